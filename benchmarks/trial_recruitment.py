@@ -4,7 +4,8 @@ against frame-wise static optimization.
 1. Speed, one BLAS thread (``hand_elbow.tools.benchmark.one_thread``): the WRAP-SINGLE model on
    the recruitment benchmark's smooth synthetic motion (``motion_frames``, 100 Hz), quadratic
    criterion; for each trial length, inverse dynamics + frame-wise DAQP and inverse dynamics +
-   the trial solve (OSQP, Clarabel where OSQP is not certified), measured side by side.
+   the trial solve (the banded interior point; also in windows, and by OSQP with Clarabel
+   where OSQP is not certified, when asked), measured side by side.
 2. Effect: a bundled task (``datasets/examples/task<N>.mot``, a segment) replayed frame-wise and
    with the trial horizon: the largest frame-to-frame activation change, and the on-/off-sets
    the EMG comparison's detection finds in the model's channel signals
@@ -12,8 +13,8 @@ against frame-wise static optimization.
    ``onset_differences``), with a figure.
 
 Run: ``python benchmarks/trial_recruitment.py --out DIR [--frames 1000] [--task 7]
-[--task-frames 200] [--window 50]``; writes ``DIR/trial_recruitment.json`` and
-``DIR/trial_recruitment.png``.
+[--task-frames 200] [--window 50] [--osqp-frames 200] [--repeat 2]``; writes
+``DIR/trial_recruitment.json`` and ``DIR/trial_recruitment.png``.
 """
 
 from __future__ import annotations
@@ -43,44 +44,62 @@ RATE_HZ = 100.0
 
 
 @one_thread
-def speed(model: he.Model, n_frames: int, window: int = 0) -> dict[str, object]:
-    """Seconds and frames/s of ID + frame-wise DAQP and ID + the trial solve on ``n_frames``
-    of the synthetic motion (quadratic criterion); with ``window`` also the trial solved in
-    windows of that many frames (``Recruitment.window_frames``)."""
+def speed(model: he.Model, n_frames: int, window: int = 0, osqp: bool = False,
+          repeat: int = 2) -> dict[str, object]:
+    """Seconds and frames/s of ID + frame-wise DAQP and ID + the trial solve (the default
+    banded interior point) on ``n_frames`` of the synthetic motion (quadratic criterion);
+    with ``window`` also the trial solved in windows of that many frames
+    (``Recruitment.window_frames``), with ``osqp`` also by OSQP (Clarabel where OSQP's answer
+    is not certified). Each case is run ``repeat`` times, each with a new solver, and the
+    best time counts (``seconds_each`` has them all): on this benchmark's VM the first touch
+    of fresh memory is slow, and a lab replaying many trials in one process pays it once."""
     frames = motion_frames(model, n_frames, RATE_HZ)
     time_s = np.arange(n_frames) / RATE_HZ
     rec = Recruitment()
-    solver = RecruitmentSolver(model, rec)
-    start = time.perf_counter()
-    for k, (q, qd, qdd) in enumerate(frames):
-        solver.solve(build_frame(model, solver.dynamics, rec, q, qd, qdd, frame_index=k), k,
-                     warn=False)
-    framewise = time.perf_counter() - start
-    out: dict[str, object] = {
-        "frames": n_frames,
-        "framewise_daqp": {"seconds": framewise, "frames_per_s": n_frames / framewise}}
-    for key, frames_per_window in (("trial", 0), ("trial_windows", window)):
-        if key == "trial_windows" and not window:
-            continue
-        rec_t = Recruitment(horizon="trial", window_frames=frames_per_window)
-        trial = TrialSolver(model, rec_t)
+    each = []
+    for _ in range(repeat):
+        solver = RecruitmentSolver(model, rec)
         start = time.perf_counter()
-        problems = [build_frame(model, trial.frame.dynamics, rec_t, q, qd, qdd, frame_index=k)
-                    for k, (q, qd, qdd) in enumerate(frames)]
-        built = time.perf_counter() - start
-        solution = trial.solve(problems, time_s)
-        total = time.perf_counter() - start
-        out[key] = {"window_frames": frames_per_window, "seconds": total,
+        for k, (q, qd, qdd) in enumerate(frames):
+            solver.solve(build_frame(model, solver.dynamics, rec, q, qd, qdd, frame_index=k),
+                         k, warn=False)
+        each.append(time.perf_counter() - start)
+    out: dict[str, object] = {
+        "frames": n_frames, "repeat": repeat,
+        "framewise_daqp": {"seconds": min(each), "seconds_each": each,
+                           "frames_per_s": n_frames / min(each)}}
+    variants = [("trial", 0, "banded")]
+    if window:
+        variants.append(("trial_windows", window, "banded"))
+    if osqp:
+        variants.append(("trial_osqp", 0, "osqp"))
+    for key, frames_per_window, trial_solver in variants:
+        rec_t = Recruitment(horizon="trial", window_frames=frames_per_window,
+                            trial_solver=trial_solver)
+        runs = []
+        for _ in range(repeat):
+            trial = TrialSolver(model, rec_t)
+            start = time.perf_counter()
+            problems = [build_frame(model, trial.frame.dynamics, rec_t, q, qd, qdd,
+                                    frame_index=k) for k, (q, qd, qdd) in enumerate(frames)]
+            built = time.perf_counter() - start
+            solution = trial.solve(problems, time_s)
+            runs.append((time.perf_counter() - start, built, solution))
+        total, built, solution = min(runs, key=lambda r: r[0])
+        out[key] = {"window_frames": frames_per_window, "trial_solver": trial_solver,
+                    "seconds": total, "seconds_each": [r[0] for r in runs],
                     "frames_per_s": n_frames / total, "inverse_dynamics_s": built,
                     "solve_s": solution.seconds, "answered_by": solution.solver,
-                    "osqp_iterations": solution.osqp_iterations, "kkt": _finite(solution.kkt),
-                    "objective": _finite(solution.objective),
+                    "qp_objective": _finite(solution.qp_objective),
+                    "solver_iterations": solution.solver_iterations,
+                    "kkt": _finite(solution.kkt), "objective": _finite(solution.objective),
                     "statuses": {s: sum(f.status == s for f in solution.frames)
                                  for s in sorted({f.status for f in solution.frames})}}
-        print(f"{n_frames:5d} frames: frame-wise DAQP {n_frames / framewise:8.1f} frames/s; "
-              f"{key} (window {frames_per_window or 'none'}) {n_frames / total:8.1f} frames/s "
-              f"(answered by {solution.solver}, {solution.osqp_iterations} OSQP iterations, "
-              f"objective {solution.objective:.6g})", flush=True)
+        print(f"{n_frames:5d} frames: frame-wise DAQP {n_frames / min(each):8.1f} frames/s; "
+              f"{key} (window {frames_per_window or 'none'}, {trial_solver}) "
+              f"{n_frames / total:8.1f} frames/s (answered by {solution.solver}, "
+              f"{solution.solver_iterations} solver iterations, objective "
+              f"{solution.objective:.6g})", flush=True)
     return out
 
 
@@ -174,7 +193,8 @@ def figure(arrays: dict[str, object], path: Path) -> Path:
 
 
 def run(out: str | Path, frames: list[int] | None = None, task: int = 7,
-        task_frames: int = 200, start: int = 0, window: int = 0) -> dict[str, object]:
+        task_frames: int = 200, start: int = 0, window: int = 0, osqp_frames: int = 0,
+        repeat: int = 2) -> dict[str, object]:
     """The whole benchmark (module docstring); writes ``out/trial_recruitment.json`` and
     ``.png`` and returns the record (JSON-able, with ``machine``)."""
     out = Path(out)
@@ -189,7 +209,7 @@ def run(out: str | Path, frames: list[int] | None = None, task: int = 7,
         "command": "python benchmarks/trial_recruitment.py " + " ".join(sys.argv[1:]),
         "model": {"config": model.config.name, "muscles": len(model.muscles),
                   "dofs": len(model.dofs)}}
-    record["speed"] = [speed(model, n, window) for n in frames]
+    record["speed"] = [speed(model, n, window, n <= osqp_frames, repeat) for n in frames]
     result, arrays = effect(model, task, task_frames, start)
     record["effect"] = result
     figure(arrays, out / "trial_recruitment.png")
@@ -213,9 +233,17 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--start", type=int, default=0, help="segment's first frame")
     p.add_argument("--window", type=int, default=0,
                    help="also time the trial solved in windows of this many frames")
+    p.add_argument("--osqp-frames", type=int, default=0,
+                   help="also time trial_solver='osqp' on the trials of at most this many "
+                        "frames (slow: Clarabel answers what OSQP does not certify)")
+    p.add_argument("--repeat", type=int, default=2,
+                   help="runs of each timed case, the best counts (default 2)")
     args = p.parse_args(argv)
     try:
-        run(args.out, args.frames, args.task, args.task_frames, args.start, args.window)
+        if args.repeat < 1:
+            raise ValueError(f"--repeat {args.repeat}: at least 1")
+        run(args.out, args.frames, args.task, args.task_frames, args.start, args.window,
+            args.osqp_frames, args.repeat)
     except ValueError as err:
         print(f"error: {err}", file=sys.stderr)
         return 2

@@ -176,7 +176,8 @@ def cmd_replay(args: argparse.Namespace) -> int:
         markers=args.markers, calibrate=not args.no_calibrate,
         scale_from_static=args.scale_from_static, web_skin_from_static=args.web_skin_from_static,
         forces=args.forces,
-        recruitment=Recruitment(criterion=args.criterion, horizon=args.horizon),
+        recruitment=Recruitment(criterion=args.criterion, horizon=args.horizon,
+                                trial_solver=args.trial_solver),
         cutoff_hz=args.cutoff_hz, marker_cutoff_hz=args.marker_cutoff_hz,
         free_valgus=args.free_valgus, progress=_Progress(f"replay {trial.name}"))
     if args.scale_from_static:
@@ -404,6 +405,9 @@ def parser() -> argparse.ArgumentParser:
     r.add_argument("--horizon", choices=("frame", "trial"), default="frame",
                    help="recruit frame by frame, or the whole trial as one QP with activation "
                         "dynamics (quadratic or polynomial; default frame)")
+    r.add_argument("--trial-solver", choices=("banded", "osqp", "clarabel"), default="banded",
+                   help="with --horizon trial: the banded interior point (default), OSQP or "
+                        "Clarabel; an answer that fails its KKT certificate goes to Clarabel")
     r.add_argument("--free-valgus", action="store_true",
                    help="find the varus/valgus angle from equilibrium")
     r.add_argument("--marker-cutoff-hz", type=float, default=6.0,

@@ -10,6 +10,7 @@ from hand_elbow.checks import check_choice, check_number
 
 CRITERIA = ("quadratic", "polynomial", "minmax")
 HORIZONS = ("frame", "trial")
+TRIAL_SOLVERS = ("banded", "osqp", "clarabel")
 STRENGTH_MODELS = ("simple", "hill")
 STRENGTHS = STRENGTH_MODELS  # the former name
 # DOFs not balanced by muscles by default: the torque-driven shoulder (and its girdle's
@@ -50,15 +51,22 @@ class Recruitment:
     min_activation: lower bounds on the activation of named muscle elements (e.g. to force a
     lumbrical to work, as in the original work's demonstration);
     horizon: ``"frame"`` (each frame on its own, static optimization) or ``"trial"`` (one QP
-    over all frames of a trial, coupled by first-order activation dynamics, solved by OSQP with
-    Clarabel as the fallback whatever ``solver`` says: ``hand_elbow.recruitment.trial``;
-    quadratic and polynomial criteria);
+    over all frames of a trial, coupled by first-order activation dynamics:
+    ``hand_elbow.recruitment.trial``; quadratic and polynomial criteria; ``solver`` is not
+    consulted, ``trial_solver`` is);
     activation_time_constants_s: (activation, deactivation) time constants in s of those
     dynamics (0 lifts that limit); used with ``horizon="trial"`` only;
     window_frames: with ``horizon="trial"``, 0 (one QP over the whole trial) or the length in
     frames of overlapping windows solved one after the other, each starting from the
-    activations the one before kept (``hand_elbow.recruitment.trial.windows``): much faster
-    on long trials, not the whole trial's exact optimum.
+    activations the one before kept (``hand_elbow.recruitment.trial.windows``): faster on
+    long trials (the README's trial-recruitment block measures by how much), but not the whole
+    trial's exact optimum;
+    trial_solver: with ``horizon="trial"``, ``"banded"`` (the default: an interior-point
+    method whose Newton systems are banded Cholesky factorisations, linear in the trial's
+    length: ``hand_elbow.recruitment.banded_qp``), ``"osqp"`` (set up once, warm-started,
+    polished; slow to converge on this problem) or ``"clarabel"``. Every answer but
+    Clarabel's must pass the trial's KKT certificate to ``tolerance``; Clarabel solves the
+    trials that do not (``TrialSolution.solver`` says which answered).
     """
 
     criterion: str = "quadratic"
@@ -75,10 +83,12 @@ class Recruitment:
     horizon: str = "frame"
     activation_time_constants_s: tuple[float, float] = (0.015, 0.050)
     window_frames: int = 0
+    trial_solver: str = "banded"
 
     def __post_init__(self) -> None:
         check_choice("Recruitment", "criterion", self.criterion, CRITERIA)
         check_choice("Recruitment", "horizon", self.horizon, HORIZONS)
+        check_choice("Recruitment", "trial_solver", self.trial_solver, TRIAL_SOLVERS)
         taus = self.activation_time_constants_s
         if not isinstance(taus, tuple | list) or len(taus) != 2:
             raise ValueError(f"Recruitment.activation_time_constants_s={taus!r} must be two "
@@ -112,7 +122,8 @@ class Recruitment:
 
     def __hash__(self) -> int:
         return hash((self.criterion, self.power, self.solver, tuple(self.min_activation),
-                     self.horizon, self.activation_time_constants_s, self.window_frames))
+                     self.horizon, self.activation_time_constants_s, self.window_frames,
+                     self.trial_solver))
 
     @property
     def strength(self) -> str:

@@ -24,19 +24,30 @@ dt/tau they are the linear rate limits -a_t dt/tau_deact <= a_{t+1} - a_t <= (1 
 dt/tau_act; a time constant of 0 lifts its limit (e = 0: the rows are the bounds 0 <= a <= 1
 already there, and are left out). The first frame's activation is free (no initial state).
 
-Solving. OSQP (operator splitting, sparse: the problem is banded in time) is set up once per
-trial in activations (better conditioned than forces) and run to ``OSQP_ACCURACY`` with
-polishing; the answer is kept only if its KKT certificate (``kkt_violation``) holds to
-``Recruitment.tolerance``, else Clarabel (interior point) solves the same sparse problem
-(``TrialSolution.solver`` says which answered). The polynomial criterion's sequential QPs update
-only the objective (a diagonal P and q) and start from the previous QP's primal and dual
-solution. As frame-wise, the reserves (and the free DOFs' torques) are then recomputed from
-the clipped activations so that every frame's equilibrium holds exactly.
+Solving (``Recruitment.trial_solver``). Every frame's QP is strictly convex in its muscles'
+activations and reserves, and the reserves enter only their own frame's equilibrium rows, so
+they can be eliminated exactly (r = tau - M a): what is left is a QP in the activations with a
+dense Hessian block per frame and rows that couple a frame only to the next. Its Newton
+systems are banded (half-bandwidth: the number of muscles), which the default ``"banded"``
+solver (``hand_elbow.recruitment.banded_qp``: Mehrotra's interior point, one LAPACK banded
+Cholesky factorisation per Newton step) exploits: its cost grows linearly with the trial's
+length. It starts from the frame-wise quadratic optimum (DAQP, one pass over the frames). The
+answer, with the reserves and equilibrium multipliers recovered, is kept only if the KKT
+certificate of the full problem (``kkt_violation``) holds to ``Recruitment.tolerance``; else
+Clarabel solves the full sparse problem (``TrialSolution.solver`` says which answered).
+``"osqp"`` is OSQP set up once per trial in activations, run to ``OSQP_ACCURACY``, polished and
+certified the same way (Clarabel where not); ``"clarabel"`` is Clarabel alone. The polynomial
+criterion's sequential QPs change only the objective (a diagonal curvature and a linear term)
+and start from the previous QP's answer. As frame-wise, the reserves (and the free DOFs'
+torques) are then recomputed from the clipped activations so that every frame's equilibrium
+holds exactly.
 
-Cost. The trial problem has about 120 variables and 400 rows per frame on WRAP-SINGLE. It is
-much slower than frame-wise DAQP (``benchmarks/trial_recruitment.py``): OSQP's ADMM seldom
-certifies trials of 50 frames or more, and the sparse factorisations of both solvers fill in
-faster than linearly with the trial's length, so keep trials to a few hundred frames.
+Cost (``hand-elbow bench``'s trial block, ``benchmarks/trial_recruitment.py``). The trial
+problem has about 120 variables and 400 rows per frame on WRAP-SINGLE. The banded solver takes
+about 20 Newton steps whatever the trial's length, each dominated by the factorisation (about
+0.1 s per 1,000 frames on one core), so it stays several times slower than frame-wise DAQP.
+OSQP's ADMM seldom certifies trials of 50 frames or more, and the general sparse
+factorisations (OSQP's and Clarabel's QDLDL) fill in: Clarabel takes about 7 s for 200 frames.
 """
 
 from __future__ import annotations
@@ -56,6 +67,7 @@ import scipy.sparse as sp
 from hand_elbow.dynamics.external import ExternalForce, checked_loads
 from hand_elbow.model.compiled import Model
 from hand_elbow.motion import Motion
+from hand_elbow.recruitment.banded_qp import BandedQP
 from hand_elbow.recruitment.problem import FrameProblem, build_frame
 from hand_elbow.recruitment.qp import variable_names
 from hand_elbow.recruitment.settings import Recruitment
@@ -76,6 +88,11 @@ from hand_elbow.results import ReservesWarning
 OSQP_ACCURACY = 1e-4
 OSQP_MAX_ITER = 2000
 FALLBACK = "clarabel"
+# The banded interior point starts from the frame-wise optimum with slacks and multipliers of
+# at least BANDED_INTERIOR (activation units; 3e-3 to 1e-1 all took 17-23 Newton steps on the
+# benchmark's 1,000 frames) and stops at Recruitment.tolerance.
+BANDED_INTERIOR = 1e-2
+BAND_CHUNK_FRAMES = 64
 # Clarabel's QDLDL factorisation is several times faster than its default (faer) here (0.56 s
 # against 3.6 s for a 50-frame trial).
 FALLBACK_OPTIONS = {"direct_solve_method": "qdldl"}
@@ -101,11 +118,13 @@ class TrialSolution:
     gives them), ``objective`` (the criterion over the trial: sum over frames and muscles of
     a^p, reserves not counted), ``qp_objective`` (the last QP's 1/2 x'Px + q'x at the
     accepted answer, in activations, reserves included; NaN when solved in windows),
-    ``solver`` (``"osqp"``, ``"clarabel"``, or with windows both joined by ``+``),
-    ``iterations`` (QPs solved), ``osqp_iterations`` (ADMM iterations, all QPs), ``kkt`` (the
-    largest KKT violation of the accepted OSQP answers; NaN where Clarabel answered, which is
-    trusted), ``converged`` (the polynomial iteration's last largest change of activation was
-    below 10 x ``tolerance`` in every window), ``seconds`` (set-up and solve, s),
+    ``solver`` (``"banded"``, ``"osqp"``, ``"clarabel"``, or with windows those used joined by
+    ``+``), ``iterations`` (QPs solved), ``solver_iterations`` (the trial solver's own
+    iterations over all QPs: Newton steps of the banded interior point, or OSQP's ADMM
+    iterations), ``kkt`` (the largest KKT violation of the accepted banded or OSQP answers;
+    NaN where Clarabel answered, which is trusted), ``converged`` (the polynomial
+    iteration's last largest change of activation was below 10 x ``tolerance`` in every
+    window), ``seconds`` (set-up and solve, s),
     ``message`` (why not solved), ``names`` (the trial problem's variable names)."""
 
     frames: list[FrameSolution]
@@ -113,7 +132,7 @@ class TrialSolution:
     qp_objective: float
     solver: str
     iterations: int
-    osqp_iterations: int
+    solver_iterations: int
     kkt: float
     converged: bool
     seconds: float
@@ -146,24 +165,36 @@ class TrialSolver:
         self.n_m = self.frame.n_m
         self.n = self.frame.n  # variables per frame: activations (or forces), reserves
         self.names_per_frame = variable_names(model, recruitment)
+        self._start: RecruitmentSolver | None = None
 
     # ------------------------------------------------------------------ the problem
     def names(self, n_frames: int) -> list[str]:
         """Variable names over the trial: ``"<frame variable>@<frame>"``, frame after frame."""
         return [f"{v}@{k}" for k in range(n_frames) for v in self.names_per_frame]
 
-    def _weights(self, activation: np.ndarray | None, n_frames: int
-                 ) -> list[tuple[np.ndarray, np.ndarray]]:
+    def _stack(self, problems: Sequence[FrameProblem]
+               ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The frames' data stacked: (M (T, n_balanced, n_muscles): the equilibrium rows in
+        activations, ``R[balanced] * strength`` as the frame-wise solver states them; tau
+        (T, n_balanced) N m; strength (T, n_muscles) N)."""
+        balanced = self.frame.balanced
+        strength = np.array([fp.strength for fp in problems], dtype=float)
+        M = np.array([fp.R[balanced] for fp in problems], dtype=float) * strength[:, None, :]
+        return M, np.array([fp.tau[balanced] for fp in problems], dtype=float), strength
+
+    def _weight_arrays(self, activation: np.ndarray | None, n_frames: int
+                       ) -> tuple[np.ndarray, np.ndarray]:
+        """The criterion's model per frame and muscle: (curvature, linear term), quadratic
+        when ``activation`` is None, else the polynomial's expansion about it."""
         if activation is None:
-            quadratic = (np.full(self.n_m, 2.0), np.zeros(self.n_m))
-            return [quadratic] * n_frames
-        return [self.frame.polynomial_weights(a) for a in activation]
+            return np.full((n_frames, self.n_m), 2.0), np.zeros((n_frames, self.n_m))
+        return self.frame.polynomial_weights(np.asarray(activation, dtype=float))
 
     def problem(self, problems: Sequence[FrameProblem], time: np.ndarray,
                 activation: np.ndarray | None = None, in_forces: bool = False,
                 initial: tuple[np.ndarray, float] | None = None) -> qpsolvers.Problem:
-        """The trial's QP as a ``qpsolvers.Problem``: each frame's QP
-        (``RecruitmentSolver.qpsolvers_problem``, criterion model about ``activation``
+        """The trial's QP as a ``qpsolvers.Problem``: each frame's QP (the one
+        ``RecruitmentSolver.qpsolvers_problem`` states, criterion model about ``activation``
         (T, n_muscles) for the polynomial criterion, quadratic when None) on the block
         diagonal, then the activation-dynamics rows (module docstring) as inequalities.
         Variables frame after frame, in activations, or with ``in_forces`` in forces (N).
@@ -174,45 +205,71 @@ class TrialSolver:
         if len(problems) != len(time) or len(problems) < 1:
             raise ValueError(f"trial problem: {len(problems)} frame problems for {len(time)} "
                              "frame times (one each, at least one frame)")
-        weights = self._weights(activation, len(problems))
-        parts = [self.frame.qpsolvers_problem(fp, w, in_forces=in_forces)
-                 for fp, w in zip(problems, weights, strict=True)]
-        P = sp.block_diag([p.P for p in parts], format="csc")
-        A = sp.block_diag([p.A for p in parts], format="csc")
-        G_frames = [p.G for p in parts if p.G is not None]
-        rows = [sp.block_diag([p.G if p.G is not None else sp.csc_matrix((0, self.n))
-                               for p in parts], format="csc")] if G_frames else []
-        h = [np.concatenate([p.h for p in parts if p.h is not None])] if G_frames else []
-        rate, rate_h = self._rate_rows(problems, time, in_forces)
+        return self._problem(self._stack(problems), time, activation, in_forces, initial)
+
+    def _problem(self, stack: tuple[np.ndarray, np.ndarray, np.ndarray], time: np.ndarray,
+                 activation: np.ndarray | None, in_forces: bool,
+                 initial: tuple[np.ndarray, float] | None) -> qpsolvers.Problem:
+        """``problem`` from the frames' stacked data (``_stack``)."""
+        M, tau, strength = stack
+        n_t, n_m, n = len(time), self.n_m, self.n
+        n_dof = n - n_m
+        pa, qa = self._weight_arrays(activation, n_t)
+        scale = strength if in_forces else np.ones((n_t, n_m))
+        rec = self.recruitment
+        p_diag = np.hstack([pa / scale**2, np.full((n_t, n_dof), 2 * rec.reserve_weight)])
+        q = np.hstack([qa / scale, np.zeros((n_t, n_dof))]).ravel()
+        # equilibrium: frame t's row i is M[t, i] / scale[t] on its muscles plus its reserve
+        t, i, j = np.nonzero(M)
+        rows = np.concatenate([t * n_dof + i, np.arange(n_t * n_dof)])
+        cols = np.concatenate([t * n + j, (np.arange(n_t)[:, None] * n + n_m
+                                           + np.arange(n_dof)).ravel()])
+        data = np.concatenate([M[t, i, j] / scale[t, j], np.ones(n_t * n_dof)])
+        A = sp.csc_matrix((data, (rows, cols)), shape=(n_t * n_dof, n_t * n))
+        # each lumbrical's force at most its finger's FDP force, frame by frame
+        entries = [(k, col, sign) for k, (lu, fdps) in enumerate(self.frame.lumbricals)
+                   for col, sign in [(lu, 1.0), *((f, -1.0) for f in fdps)]]
+        blocks, bounds = [], []
+        if entries:
+            k_l, j_l, sign_l = (np.array(v) for v in zip(*entries, strict=True))
+            n_l = len(self.frame.lumbricals)
+            frame = np.repeat(np.arange(n_t), len(k_l))
+            jj = np.tile(j_l, n_t)
+            blocks.append(sp.csc_matrix(
+                (np.tile(sign_l, n_t) * strength[frame, jj] / scale[frame, jj],
+                 (frame * n_l + np.tile(k_l, n_t), frame * n + jj)),
+                shape=(n_t * n_l, n_t * n)))
+            bounds.append(np.zeros(n_t * n_l))
+        rate, rate_h = self._rate_rows(time, scale)
         if rate is not None:
-            rows.append(rate)
-            h.append(rate_h)
-        G = sp.vstack(rows, format="csc") if rows else None
-        lb = np.concatenate([p.lb for p in parts])
-        ub = np.concatenate([p.ub for p in parts])
+            blocks.append(rate)
+            bounds.append(rate_h)
+        G = sp.vstack(blocks, format="csc") if blocks else None
+        lb = np.full((n_t, n), -np.inf)
+        ub = np.full((n_t, n), np.inf)
+        lb[:, :n_m] = self.frame._min_activation * scale
+        ub[:, :n_m] = scale
+        lb, ub = lb.ravel(), ub.ravel()
         if initial is not None:
             a_before, dt = initial
-            e_a, e_d = activation_rate_factors(np.array([dt]),
-                                               self.recruitment.activation_time_constants_s)
-            scale = problems[0].strength if in_forces else 1.0
-            lb[:self.n_m] = np.maximum(lb[:self.n_m], a_before * e_d[0] * scale)
-            ub[:self.n_m] = np.minimum(ub[:self.n_m], (1.0 - (1.0 - a_before) * e_a[0]) * scale)
-            ub[:self.n_m] = np.maximum(ub[:self.n_m], lb[:self.n_m])  # rounding only
-        return qpsolvers.Problem(P, np.concatenate([p.q for p in parts]), G,
-                                 np.concatenate(h) if h else None, A,
-                                 np.concatenate([p.b for p in parts]), lb, ub)
+            e_a, e_d = activation_rate_factors(np.array([dt]), rec.activation_time_constants_s)
+            lb[:n_m] = np.maximum(lb[:n_m], a_before * e_d[0] * scale[0])
+            ub[:n_m] = np.minimum(ub[:n_m], (1.0 - (1.0 - a_before) * e_a[0]) * scale[0])
+            ub[:n_m] = np.maximum(ub[:n_m], lb[:n_m])  # rounding only
+        return qpsolvers.Problem(sp.diags(p_diag.ravel()).tocsc(), q, G,
+                                 np.concatenate(bounds) if bounds else None, A,
+                                 tau.ravel().copy(), lb, ub)
 
-    def _rate_rows(self, problems: Sequence[FrameProblem], time: np.ndarray, in_forces: bool
+    def _rate_rows(self, time: np.ndarray, scale: np.ndarray
                    ) -> tuple[sp.csc_matrix | None, np.ndarray]:
         """The activation-dynamics rows in G x <= h form: for each frame pair and muscle,
-        a_{t+1} - e_a a_t <= 1 - e_a (rise) and -(a_{t+1} - e_d a_t) <= 0 (decay)."""
-        n_t, n_m, n = len(problems), self.n_m, self.n
+        a_{t+1} - e_a a_t <= 1 - e_a (rise) and -(a_{t+1} - e_d a_t) <= 0 (decay); the
+        variables are a * ``scale`` (T, n_muscles)."""
+        n_t, n_m, n = len(time), self.n_m, self.n
         if n_t < 2:
             return None, np.zeros(0)
         e_a, e_d = activation_rate_factors(np.diff(time),
                                            self.recruitment.activation_time_constants_s)
-        strength = (np.array([fp.strength for fp in problems]) if in_forces
-                    else np.ones((n_t, n_m)))
         t = np.repeat(np.arange(n_t - 1), n_m)
         m = np.tile(np.arange(n_m), n_t - 1)
         blocks, bounds = [], []
@@ -220,7 +277,7 @@ class TrialSolver:
             if not np.any(e > 0):  # a time constant of 0: no limit
                 continue
             k = np.arange(len(t))
-            data = np.concatenate([sign / strength[t + 1, m], -sign * e[t] / strength[t, m]])
+            data = np.concatenate([sign / scale[t + 1, m], -sign * e[t] / scale[t, m]])
             cols = np.concatenate([(t + 1) * n + m, t * n + m])
             blocks.append(sp.csc_matrix((data, (np.concatenate([k, k]), cols)),
                                         shape=(len(t), n_t * n)))
@@ -244,14 +301,14 @@ class TrialSolver:
             raise ValueError(f"trial: {n_t} frame problems for {len(time)} frame times (one "
                              "each, at least one frame)")
         frames: list[FrameSolution] = []
-        used, iterations, osqp_iterations, kkt, notes = set(), 0, 0, 0.0, []
+        used, iterations, solver_iterations, kkt, notes = set(), 0, 0, 0.0, []
         qp_objective, converged = 0.0, True
         initial: tuple[np.ndarray, float] | None = None
         for first, stop, keep in windows(n_t, rec.window_frames):
             part = self._solve_range(problems[first:stop], time[first:stop], initial)
-            x, solver, its, osqp_its, part_kkt, change, part_objective = part
+            x, solver, its, solver_its, part_kkt, change, part_objective = part
             used.add(solver)
-            iterations, osqp_iterations = iterations + its, osqp_iterations + osqp_its
+            iterations, solver_iterations = iterations + its, solver_iterations + solver_its
             kkt = max(kkt, part_kkt) if np.isfinite(part_kkt) else math.nan
             if x is None:
                 frames += [self._failed(problems[k], k, solver) for k in range(first, keep)]
@@ -276,7 +333,7 @@ class TrialSolver:
         ok = all(f.status != "failed" for f in frames)
         objective = float(sum(f.objective for f in frames)) if ok else math.nan
         return TrialSolution(frames, objective, qp_objective, "+".join(sorted(used)),
-                             iterations, osqp_iterations, kkt, converged,
+                             iterations, solver_iterations, kkt, converged,
                              _time.perf_counter() - start, "; ".join(notes), self.names(n_t))
 
     def _solve_range(self, problems: list[FrameProblem], time: np.ndarray,
@@ -285,12 +342,12 @@ class TrialSolver:
         """One QP (or the polynomial criterion's sequence) over consecutive frames, starting
         from ``initial`` (the activations of the frame before and the time step to it, s) or
         free. Returns (activations (T, n_muscles) or None, the solver of the last answer, QPs,
-        OSQP iterations, KKT violation (NaN for Clarabel), last change of activation, the last
-        QP's objective)."""
+        the trial solver's own iterations, KKT violation (NaN for Clarabel), last change of
+        activation, the last QP's objective)."""
         rec, n_t, n_m, n = self.recruitment, len(problems), self.n_m, self.n
-        qp = self.problem(problems, time, initial=initial)
-        P, q, A, lo, hi = _osqp_form(qp)
-        engine = _Osqp(P, q, A, lo, hi, rec.tolerance)
+        stack = self._stack(problems)
+        qp = self._problem(stack, time, None, False, initial)
+        engine = self._engine(problems, stack[0], qp)
         x, used, kkt = engine.solve()
         if x is None:
             x, used, kkt = _clarabel(qp, rec.tolerance), FALLBACK, math.nan
@@ -298,7 +355,7 @@ class TrialSolver:
         if x is not None and rec.criterion == "polynomial":
             for _ in range(rec.max_iterations):
                 a_prev = x.reshape(n_t, n)[:, :n_m]
-                qp = self.problem(problems, time, a_prev, initial=initial)
+                qp = self._problem(stack, time, a_prev, False, initial)
                 engine.update_objective(qp.P.diagonal(), qp.q)
                 x_new, used, kkt = engine.solve()
                 if x_new is None:
@@ -316,6 +373,22 @@ class TrialSolver:
         objective = float(0.5 * x @ (qp.P @ x) + qp.q @ x)
         return (x.reshape(n_t, n)[:, :n_m], used, iterations, engine.iterations, kkt, change,
                 objective)
+
+    def _engine(self, problems: list[FrameProblem], M: np.ndarray, qp: qpsolvers.Problem
+                ) -> _Osqp | _Banded | _Clarabel:
+        """The ``Recruitment.trial_solver`` set up on the trial's QP (in activations)."""
+        rec = self.recruitment
+        if rec.trial_solver == "clarabel":
+            return _Clarabel(qp, rec.tolerance)
+        P, q, A, lo, hi = _osqp_form(qp)
+        if rec.trial_solver == "osqp":
+            return _Osqp(P, q, A, lo, hi, rec.tolerance)
+        if self._start is None:  # the frame-wise quadratic optimum: the interior point's start
+            self._start = RecruitmentSolver(self.model, dataclasses.replace(
+                rec, criterion="quadratic", horizon="frame"))
+        start = np.array([self._start.solve(fp, k, warn=False).activation
+                          for k, fp in enumerate(problems)])
+        return _Banded(qp, (P, q, A, lo, hi), M, start, rec.tolerance)
 
     def _failed(self, fp: FrameProblem, k: int, used: str) -> FrameSolution:
         free_torque = np.zeros(len(fp.tau))
@@ -391,6 +464,107 @@ class _Osqp:
         x, y = np.asarray(res.x, dtype=float), np.asarray(res.y, dtype=float)
         kkt = kkt_violation(self.P_diag, self.q, self.A, self.lo, self.hi, x, y)
         return (x, "osqp", kkt) if kkt <= self.tolerance else (None, "osqp", math.nan)
+
+
+class _Banded:
+    """The banded interior point (``hand_elbow.recruitment.banded_qp``) on the trial's QP in
+    activations with the reserves eliminated: a frame's reserves are r = tau - M a (its
+    equilibrium rows), so its cost 1/2 r'P_r r + 1/2 a'P_a a + q_a'a becomes a QP in a alone
+    with Hessian P_a + M'P_r M (dense within the frame) and the bounds, lumbrical and
+    activation-dynamics rows as they are. Frames couple only through the dynamics rows, one
+    frame apart, so the Newton matrices are banded with half-bandwidth n_muscles. Starts from
+    ``start`` (T, n_muscles), then from its last answer (the polynomial criterion); an answer
+    is accepted only if the KKT certificate of the full QP (reserves and equilibrium
+    multipliers recovered) holds to ``tolerance``."""
+
+    def __init__(self, qp: qpsolvers.Problem, osqp_form: tuple, M: np.ndarray,
+                 start: np.ndarray, tolerance: float) -> None:
+        n_t, n_dof, n_m = M.shape
+        n = n_m + n_dof
+        self.shape, self.M, self.tau = (n_t, n_m, n_dof), M, qp.b.reshape(n_t, n_dof)
+        self.form, self.tolerance, self.iterations = osqp_form, tolerance, 0
+        columns = np.arange(n_t)[:, None] * n
+        self.muscles = (columns + np.arange(n_m)).ravel()
+        self.reserves = (columns + n_m + np.arange(n_dof)).ravel()
+        p_diag = qp.P.diagonal()
+        if np.any(qp.q[self.reserves] != 0):
+            raise ValueError("banded trial QP: reserves with a linear cost")
+        self.p_reserve = p_diag[self.reserves].reshape(n_t, n_dof)
+        # The band of M'P_r M in LAPACK's upper storage, built column by column (the storage's
+        # contiguous direction): column p of frame t holds H_t[i, p], i <= p, in rows
+        # n_m - p + i. Frames go in chunks: one batched product and one gather per chunk
+        # (per-frame or per-column loops, or one product over the whole trial, were 10x slower).
+        columns = np.empty((n_t, n_m * (n_m + 1)))
+        columns.fill(0.0)
+        p, i = np.tril_indices(n_m)
+        source, target = p * n_m + i, p * (n_m + 1) + n_m - p + i
+        weighted = M * self.p_reserve[:, :, None]
+        for first in range(0, n_t, BAND_CHUNK_FRAMES):
+            part = slice(first, min(n_t, first + BAND_CHUNK_FRAMES))
+            blocks = np.matmul(weighted[part].transpose(0, 2, 1), M[part])
+            columns[part][:, target] = blocks.reshape(len(blocks), -1)[:, source]
+        base = columns.reshape(n_t * n_m, n_m + 1).T  # Fortran-ordered (n_m + 1, T n_m)
+        lb, ub = qp.lb[self.muscles], qp.ub[self.muscles]
+        eye = sp.identity(n_t * n_m, format="csr")
+        blocks_g, bounds = [-eye, eye], [-lb, ub]
+        if qp.G is not None:
+            blocks_g.append(sp.csr_matrix(qp.G)[:, self.muscles])
+            bounds.append(qp.h)
+        self.qp = BandedQP(base, self._hess_matvec, np.zeros(n_t * n_m),
+                           sp.vstack(blocks_g, format="csr"), np.concatenate(bounds))
+        self.x = np.clip(start.ravel(), lb, ub)
+        self.update_objective(p_diag, qp.q)
+
+    def update_objective(self, p_diag: np.ndarray, q: np.ndarray) -> None:
+        """A new criterion model (the muscles' diagonal curvature and linear term)."""
+        n_t, n_m, _ = self.shape
+        self.p_muscle = p_diag[self.muscles].reshape(n_t, n_m)
+        self.form = (p_diag, q, *self.form[2:])
+        weighted_tau = self.p_reserve * self.tau
+        c = q[self.muscles].reshape(n_t, n_m) - np.einsum("tki,tk->ti", self.M, weighted_tau)
+        self.qp.c, self.qp.h_diagonal = c.ravel(), self.p_muscle.ravel()
+        self.qp.constant = 0.5 * float(np.sum(weighted_tau * self.tau))
+
+    def _hess_matvec(self, x: np.ndarray) -> np.ndarray:
+        n_t, n_m, _ = self.shape
+        a = x.reshape(n_t, n_m)
+        pulls = np.einsum("tkj,tj->tk", self.M, a) * self.p_reserve
+        return (self.p_muscle * a + np.einsum("tki,tk->ti", self.M, pulls)).ravel()
+
+    def solve(self) -> tuple[np.ndarray | None, str, float]:
+        result = self.qp.solve(self.x, tolerance=self.tolerance, interior=BANDED_INTERIOR)
+        self.iterations += result.iterations
+        if result.status != "solved":
+            return None, "banded", math.nan
+        self.x = result.x
+        n_t, n_m, n_dof = self.shape
+        a = result.x.reshape(n_t, n_m)
+        reserve = self.tau - np.einsum("tkj,tj->tk", self.M, a)
+        x = np.empty(n_t * (n_m + n_dof))
+        x[self.muscles], x[self.reserves] = result.x, reserve.ravel()
+        # multipliers in the OSQP form's rows: equilibrium (-P_r r: stationarity in r), the
+        # general rows, then the muscles' bounds (upper minus lower)
+        n_a = n_t * n_m
+        z = result.z
+        y = np.concatenate([-(self.p_reserve * reserve).ravel(), z[2 * n_a:],
+                            z[n_a:2 * n_a] - z[:n_a]])
+        p_diag, q, A, lo, hi = self.form
+        kkt = kkt_violation(p_diag, q, A, lo, hi, x, y)
+        return (x, "banded", kkt) if kkt <= self.tolerance else (None, "banded", math.nan)
+
+
+class _Clarabel:
+    """Clarabel as the trial solver (``Recruitment.trial_solver="clarabel"``)."""
+
+    def __init__(self, qp: qpsolvers.Problem, tolerance: float) -> None:
+        self.qp, self.tolerance, self.iterations = qp, tolerance, 0
+
+    def update_objective(self, p_diag: np.ndarray, q: np.ndarray) -> None:
+        self.qp = qpsolvers.Problem(sp.diags(p_diag).tocsc(), q, self.qp.G, self.qp.h,
+                                    self.qp.A, self.qp.b, self.qp.lb, self.qp.ub)
+
+    def solve(self) -> tuple[np.ndarray | None, str, float]:
+        return _clarabel(self.qp, self.tolerance), FALLBACK, math.nan
 
 
 def _clarabel(qp: qpsolvers.Problem, tolerance: float) -> np.ndarray | None:

@@ -107,6 +107,48 @@ def test_a_200_frame_trial_matches_clarabel(reference_model):
     assert abs(_qp_objective(problem, x) - best) <= 1e-5 * abs(best)
 
 
+def _trial_solution(model: he.Model, motion: he.Motion, rec: Recruitment):
+    from hand_elbow.recruitment import TrialSolver
+    from hand_elbow.recruitment.trial import motion_problems
+
+    return TrialSolver(model, rec).solve(motion_problems(model, motion, rec), motion.time)
+
+
+def test_the_trial_solvers_agree_and_the_banded_answer_is_certified(reference_model):
+    motion = _task(30, start=40)
+    answers = {}
+    for name in ("banded", "clarabel", "osqp"):
+        answers[name] = _trial_solution(reference_model, motion,
+                                        Recruitment(horizon="trial", trial_solver=name))
+    banded = answers["banded"]
+    assert banded.solver == "banded" and 0 < banded.kkt <= 1e-7
+    assert answers["clarabel"].solver == "clarabel"
+    assert answers["osqp"].solver in ("osqp", "clarabel")  # OSQP's own answer if certified
+    for other in ("clarabel", "osqp"):
+        assert abs(answers[other].qp_objective - banded.qp_objective) <= (
+            1e-6 * abs(banded.qp_objective))
+
+
+def test_an_uncertified_banded_answer_goes_to_clarabel(reference_model, monkeypatch):
+    from hand_elbow.recruitment import trial
+
+    motion = _task(12)
+    rec = Recruitment(horizon="trial")
+    good = _trial_solution(reference_model, motion, rec)
+    # a banded answer that fails its certificate (every multiplier doubled) is not kept
+    original = trial.BandedQP.solve
+
+    def wrong_multipliers(self, *args, **kwargs):
+        result = original(self, *args, **kwargs)
+        result.z = 2.0 * result.z + 1.0
+        return result
+
+    monkeypatch.setattr(trial.BandedQP, "solve", wrong_multipliers)
+    fallback = _trial_solution(reference_model, motion, rec)
+    assert fallback.solver == "clarabel"
+    assert abs(fallback.qp_objective - good.qp_objective) <= 1e-6 * abs(good.qp_objective)
+
+
 def test_trial_problem_names_map_onto_the_results(reference_model):
     motion = _task(5)
     rec = Recruitment(horizon="trial")
@@ -143,6 +185,8 @@ def test_bad_settings_raise_clear_errors(reference_model):
         Recruitment(activation_time_constants_s=(0.01,))
     with pytest.raises(ValueError, match="minmax"):
         Recruitment(horizon="trial", criterion="minmax")
+    with pytest.raises(ValueError, match="trial_solver"):
+        Recruitment(horizon="trial", trial_solver="cvxpy")
     motion = _task(5)
     with pytest.raises(ValueError, match="free_valgus"):
         he.replay(reference_model, motion, recruitment=Recruitment(horizon="trial"),
@@ -151,7 +195,10 @@ def test_bad_settings_raise_clear_errors(reference_model):
 
 def test_cli_replay_takes_the_horizon(tmp_path):
     args = parser().parse_args(["replay", "x.mot", "--horizon", "trial", "--out", "o"])
-    assert args.horizon == "trial"
+    assert args.horizon == "trial" and args.trial_solver == "banded"
+    args = parser().parse_args(["replay", "x.mot", "--horizon", "trial", "--trial-solver",
+                                "osqp", "--out", "o"])
+    assert args.trial_solver == "osqp"
     motion = _task(20)
     trial = write_angles(tmp_path / "short.mot", motion.time, motion.dofs, motion.q)
     out = tmp_path / "out"

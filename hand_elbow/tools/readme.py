@@ -760,24 +760,40 @@ def render_trial_recruitment(results_dir: str | Path | None = None) -> str:
     ``trial_recruitment.json`` in ``benchmarks/results/trial_recruitment/``)."""
     path = Path(results_dir or RESULTS_DIR) / "trial_recruitment" / "trial_recruitment.json"
     record = _result_file(path, f"python benchmarks/trial_recruitment.py --out {path.parent} "
-                                "--frames 50 200 1000 --window 50")
+                                "--frames 50 200 1000 --window 50 --osqp-frames 200")
+
+    def cell(run: dict | None) -> str:
+        if not run:
+            return "-"
+        return (f"{_num(float(run['frames_per_s']), 2)} ({run['answered_by']}, "
+                f"{run['solver_iterations']:,} iterations)")
+
     rows = []
-    for run in _field(record, "speed", str(path)):
-        trial, windows = run["trial"], run.get("trial_windows")
+    runs = _field(record, "speed", str(path))
+    for run in runs:
+        windows = run.get("trial_windows")
+        excess = ""
+        if windows and windows.get("objective") and run["trial"].get("objective"):
+            whole = float(run["trial"]["objective"])
+            excess = (f", criterion {(float(windows['objective']) - whole) / whole:+.1e} "
+                      "relative to one QP")
         rows.append([f"{run['frames']:,}", _num(float(run["framewise_daqp"]["frames_per_s"]), 3),
-                     f"{_num(float(trial['frames_per_s']), 2)} ({trial['answered_by']})",
-                     "-" if not windows else
-                     f"{_num(float(windows['frames_per_s']), 2)} ({windows['answered_by']}, "
-                     f"windows of {windows['window_frames']})"])
+                     cell(run["trial"]),
+                     cell(windows) + (f", windows of {windows['window_frames']}{excess}"
+                                      if windows else ""),
+                     cell(run.get("trial_osqp"))])
+    repeat = runs[0].get("repeat", 1) if runs else 1
     e = _field(record, "effect", str(path))
     shifts = [(c, abs(x)) for c, ch in e["channels"].items()
               for x in (*ch["onset_shift_s"], *ch["offset_shift_s"]) if x is not None]
     worst = max(shifts, key=lambda cx: cx[1]) if shifts else None
     return "\n".join([
         f"`{record['command']}` ({_machine(record)}; {record['date'][:10]}): ID + recruitment, "
-        f"frames/s, on the recruitment benchmark's smooth motion (WRAP-SINGLE, quadratic):", "",
-        *_table(["frames", "frame-wise DAQP", "trial horizon, one QP", "trial horizon, windows"],
-                rows), "",
+        f"frames/s (best of {repeat} runs, one BLAS thread), on the recruitment benchmark's "
+        f"smooth motion (WRAP-SINGLE, quadratic); in brackets the solver that answered and its "
+        f"own iterations (Newton steps, or OSQP's ADMM iterations):", "",
+        *_table(["frames", "frame-wise DAQP", "trial horizon, banded", "trial horizon, banded "
+                 "in windows", "trial horizon, OSQP"], rows), "",
         f"On `task{e['task']}.mot` (frames {e['start_frame']}-{e['start_frame'] + e['frames'] - 1},"
         f" {_num(float(e['rate_hz']), 3)} Hz, time constants "
         f"{' / '.join(_num(1e3 * float(t), 2) for t in e['activation_time_constants_s'])} ms): "
