@@ -1,5 +1,5 @@
 """Whole-trial recruitment: one QP over all frames of a trial, coupled by activation dynamics
-(``Recruitment(horizon="trial")``), solved by OSQP.
+(``Recruitment(horizon="trial")``), solved by a banded interior point (or OSQP, or Clarabel).
 
 Static optimization shares each frame's load on its own, so an activation can jump from 0 to 1
 between two frames 10 ms apart. Here the frames' problems (``build_frame``, each stated by
@@ -349,7 +349,7 @@ class TrialSolver:
         qp = self._problem(stack, time, None, False, initial)
         engine = self._engine(problems, stack[0], qp)
         x, used, kkt = engine.solve()
-        if x is None:
+        if x is None and used != FALLBACK:
             x, used, kkt = _clarabel(qp, rec.tolerance), FALLBACK, math.nan
         iterations, change = 1, 0.0
         if x is not None and rec.criterion == "polynomial":
@@ -358,7 +358,7 @@ class TrialSolver:
                 qp = self._problem(stack, time, a_prev, False, initial)
                 engine.update_objective(qp.P.diagonal(), qp.q)
                 x_new, used, kkt = engine.solve()
-                if x_new is None:
+                if x_new is None and used != FALLBACK:
                     x_new, used, kkt = _clarabel(qp, rec.tolerance), FALLBACK, math.nan
                 iterations += 1
                 if x_new is None:
