@@ -31,9 +31,11 @@ dense Hessian block per frame and rows that couple a frame only to the next. Its
 systems are banded (half-bandwidth: the number of muscles), which the default ``"banded"``
 solver (``hand_elbow.recruitment.banded_qp``: Mehrotra's interior point, one LAPACK banded
 Cholesky factorisation per Newton step) exploits: its cost grows linearly with the trial's
-length. It starts from the frame-wise quadratic optimum (DAQP, one pass over the frames). The
-answer, with the reserves and equilibrium multipliers recovered, is kept only if the KKT
-certificate of the full problem (``kkt_violation``) holds to ``Recruitment.tolerance``; else
+length. It starts from the frame-wise quadratic optimum (DAQP, one pass over the frames) and
+first leaves out the rows that seldom bind (the upper bounds and the rise limits), putting all
+rows back and solving again only if its answer breaks one of them. The answer, with the
+reserves and equilibrium multipliers recovered, is kept only if the KKT certificate of the
+full problem (``kkt_violation``) holds to ``Recruitment.tolerance``; else
 Clarabel solves the full sparse problem (``TrialSolution.solver`` says which answered).
 ``"osqp"`` is OSQP set up once per trial in activations, run to ``OSQP_ACCURACY``, polished and
 certified the same way (Clarabel where not); ``"clarabel"`` is Clarabel alone. The polynomial
@@ -503,17 +505,31 @@ class _Banded:
             part = slice(first, min(n_t, first + BAND_CHUNK_FRAMES))
             blocks = np.matmul(weighted[part].transpose(0, 2, 1), M[part])
             columns[part][:, target] = blocks.reshape(len(blocks), -1)[:, source]
-        base = columns.reshape(n_t * n_m, n_m + 1).T  # Fortran-ordered (n_m + 1, T n_m)
+        self._base = columns.reshape(n_t * n_m, n_m + 1).T  # Fortran-ordered (n_m + 1, T n_m)
         lb, ub = qp.lb[self.muscles], qp.ub[self.muscles]
+        # All rows: the lower bounds, the upper bounds, then the general rows (lumbrical and
+        # activation dynamics). The rows with a positive right-hand side at the start (the
+        # upper bounds, the rise limits) seldom bind at the activations of ordinary motions;
+        # they are left out of the first solve, and put back (all rows, solved again from
+        # there) only if its answer breaks one of them. An answer that keeps them is the full
+        # problem's optimum with zero multipliers on them, which the certificate then checks.
         eye = sp.identity(n_t * n_m, format="csr")
-        blocks_g, bounds = [-eye, eye], [-lb, ub]
-        if qp.G is not None:
-            blocks_g.append(sp.csr_matrix(qp.G)[:, self.muscles])
-            bounds.append(qp.h)
-        self.qp = BandedQP(base, self._hess_matvec, np.zeros(n_t * n_m),
-                           sp.vstack(blocks_g, format="csr"), np.concatenate(bounds))
+        general = sp.csr_matrix(qp.G)[:, self.muscles] if qp.G is not None else None
+        self.G_all = sp.vstack([-eye, eye] + ([general] if general is not None else []),
+                               format="csr")
+        self.h_all = np.concatenate([-lb, ub] + ([qp.h] if general is not None else []))
+        n_a = n_t * n_m
+        self.kept = np.ones(len(self.h_all), dtype=bool)
+        self.kept[n_a:] = self.h_all[n_a:] <= 0
         self.x = np.clip(start.ravel(), lb, ub)
+        self.qp = self._qp(self.kept)
         self.update_objective(p_diag, qp.q)
+
+    def _qp(self, kept: np.ndarray) -> BandedQP:
+        """The banded QP over the rows ``kept`` (its objective set by ``update_objective``)."""
+        n_t, n_m, _ = self.shape
+        return BandedQP(self._base, self._hess_matvec, np.zeros(n_t * n_m), self.G_all[kept],
+                        self.h_all[kept])
 
     def update_objective(self, p_diag: np.ndarray, q: np.ndarray) -> None:
         """A new criterion model (the muscles' diagonal curvature and linear term)."""
@@ -534,9 +550,22 @@ class _Banded:
     def solve(self) -> tuple[np.ndarray | None, str, float]:
         result = self.qp.solve(self.x, tolerance=self.tolerance, interior=BANDED_INTERIOR)
         self.iterations += result.iterations
+        if result.status == "solved" and not self.kept.all():
+            left_out = ~self.kept
+            broken = self.G_all[left_out] @ result.x - self.h_all[left_out]
+            if np.any(broken > self.tolerance * (1.0 + np.abs(self.h_all[left_out]))):
+                self.kept[:] = True  # all rows, from the answer found
+                objective = (self.qp.c, self.qp.h_diagonal, self.qp.constant)
+                self.qp = self._qp(self.kept)
+                self.qp.c, self.qp.h_diagonal, self.qp.constant = objective
+                result = self.qp.solve(result.x, tolerance=self.tolerance,
+                                       interior=BANDED_INTERIOR)
+                self.iterations += result.iterations
         if result.status != "solved":
             return None, "banded", math.nan
         self.x = result.x
+        z = np.zeros(len(self.h_all))
+        z[self.kept] = result.z
         n_t, n_m, n_dof = self.shape
         a = result.x.reshape(n_t, n_m)
         reserve = self.tau - np.einsum("tkj,tj->tk", self.M, a)
@@ -545,7 +574,6 @@ class _Banded:
         # multipliers in the OSQP form's rows: equilibrium (-P_r r: stationarity in r), the
         # general rows, then the muscles' bounds (upper minus lower)
         n_a = n_t * n_m
-        z = result.z
         y = np.concatenate([-(self.p_reserve * reserve).ravel(), z[2 * n_a:],
                             z[n_a:2 * n_a] - z[:n_a]])
         p_diag, q, A, lo, hi = self.form

@@ -129,6 +129,24 @@ def test_the_trial_solvers_agree_and_the_banded_answer_is_certified(reference_mo
             1e-6 * abs(banded.qp_objective))
 
 
+def test_a_binding_rise_limit_is_put_back_and_held(reference_model):
+    # tau_act = 0.5 s: an activation rises at most about 2 % of its headroom per 10 ms frame,
+    # so the rise rows, left out of the banded solver's first solve, bind and must come back
+    motion = _task(40, start=30)
+    slow_rise = (0.5, 0.05)
+    rec = Recruitment(horizon="trial", activation_time_constants_s=slow_rise)
+    banded = _trial_solution(reference_model, motion, rec)
+    a = banded.activation
+    rise = 1.0 - (1.0 - a[:-1]) * np.exp(-np.diff(motion.time)[:, None] / slow_rise[0])
+    assert np.all(a[1:] <= rise + 1e-6)
+    assert np.any(a[1:] >= rise - 1e-7)  # binding somewhere
+    assert banded.solver == "banded"
+    reference = _trial_solution(reference_model, motion, Recruitment(
+        horizon="trial", activation_time_constants_s=slow_rise, trial_solver="clarabel"))
+    assert abs(reference.qp_objective - banded.qp_objective) <= (
+        1e-6 * abs(reference.qp_objective))
+
+
 def test_an_uncertified_banded_answer_goes_to_clarabel(reference_model, monkeypatch):
     from hand_elbow.recruitment import trial
 
@@ -147,6 +165,36 @@ def test_an_uncertified_banded_answer_goes_to_clarabel(reference_model, monkeypa
     fallback = _trial_solution(reference_model, motion, rec)
     assert fallback.solver == "clarabel"
     assert abs(fallback.qp_objective - good.qp_objective) <= 1e-6 * abs(good.qp_objective)
+
+
+def test_the_trial_problem_stacks_the_frame_wise_problems(reference_model):
+    # the trial QP is assembled for all frames at once; each frame's block must be the QP the
+    # frame-wise solver states for that frame (RecruitmentSolver.qpsolvers_problem)
+    import scipy.sparse as sp
+
+    from hand_elbow.recruitment import TrialSolver
+    from hand_elbow.recruitment.trial import motion_problems
+
+    motion = _task(6, start=20)
+    rec = Recruitment(horizon="trial", min_activation={reference_model.muscles[5]: 0.02})
+    solver = TrialSolver(reference_model, rec)
+    problems = motion_problems(reference_model, motion, rec)
+    activation = np.random.default_rng(0).uniform(0.0, 0.3, (6, solver.n_m))
+    for kwargs in ({}, {"in_forces": True}, {"activation": activation, "in_forces": True}):
+        whole = solver.problem(problems, motion.time, **kwargs)
+        weights = (solver.frame.polynomial_weights(activation) if "activation" in kwargs
+                   else (np.full((6, solver.n_m), 2.0), np.zeros((6, solver.n_m))))
+        parts = [solver.frame.qpsolvers_problem(fp, (weights[0][k], weights[1][k]),
+                                                in_forces=kwargs.get("in_forces", False))
+                 for k, fp in enumerate(problems)]
+        for name in ("P", "A"):
+            stacked = sp.block_diag([getattr(p, name) for p in parts])
+            assert abs(getattr(whole, name) - stacked).max() == 0.0
+        lumbricals = sp.block_diag([p.G for p in parts])
+        assert abs(whole.G[:lumbricals.shape[0]] - lumbricals).max() == 0.0
+        for name in ("q", "b", "lb", "ub"):
+            assert np.array_equal(getattr(whole, name),
+                                  np.concatenate([getattr(p, name) for p in parts]))
 
 
 def test_trial_problem_names_map_onto_the_results(reference_model):

@@ -760,7 +760,7 @@ def render_trial_recruitment(results_dir: str | Path | None = None) -> str:
     ``trial_recruitment.json`` in ``benchmarks/results/trial_recruitment/``)."""
     path = Path(results_dir or RESULTS_DIR) / "trial_recruitment" / "trial_recruitment.json"
     record = _result_file(path, f"python benchmarks/trial_recruitment.py --out {path.parent} "
-                                "--frames 50 200 1000 --window 50 --osqp-frames 200")
+                                "--frames 50 200 1000 --window 50 --osqp-frames 200 --repeat 3")
 
     def cell(run: dict | None) -> str:
         if not run:
