@@ -108,7 +108,7 @@ def cmd_validate(args: argparse.Namespace) -> int:
 
         if not (args.emg and args.motion):
             raise ValueError("validate emg needs --emg FILE.csv and --motion FILE")
-        comparison = emg.run_emg(model, args.emg, args.motion)
+        comparison = emg.run_emg(model, args.emg, args.motion, horizon=args.horizon)
         print(json.dumps(comparison.summary, indent=2, default=str))
         if args.out:
             out = Path(args.out)
@@ -452,6 +452,9 @@ def parser() -> argparse.ArgumentParser:
     v.add_argument("--out", help="folder for the report (created)")
     v.add_argument("--emg", help="for 'emg': the EMG recording (.csv)")
     v.add_argument("--motion", help="for 'emg': the motion (.c3d, .trc, .mot, .sto, .csv)")
+    v.add_argument("--horizon", choices=("frame", "trial"), default="frame",
+                   help="for 'emg': recruit frame by frame (default, as the original study) "
+                        "or the whole recording with activation dynamics")
     _model_options(v)
     v.set_defaults(func=cmd_validate)
     from hand_elbow.studies.cli import add_study_parser

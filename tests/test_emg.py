@@ -508,3 +508,25 @@ def test_validate_emg_command(tmp_path, capsys):
     assert "ECU" in (out / "emg_summary.json").read_text()
     assert main(["validate", "emg", "--emg", str(emg_path)]) == 2
     assert "needs --emg" in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_the_emg_comparison_can_recruit_the_whole_recording(model, tmp_path):
+    # with the trial horizon the model's activations obey first-order activation dynamics
+    # (40 frames/s, default time constants), so its on-/off-sets move; the comparison runs.
+    # Slow (about 30 s): the power-5 criterion's sequential QPs over the whole recording run
+    # to their limit of 50 here (the last change of activation about 6e-6 against 1e-6).
+    motion_path = _short_motion(tmp_path)
+    rng = np.random.default_rng(3)
+    t, ecu = synthetic_emg(rng, 2.0, [(0.7, 1.3)], level=0.6, rest=0.01)
+    emg_path = tmp_path / "emg.csv"
+    emg_path.write_text("\n".join(["time,ECU", "# mvc: ECU=1.0", *(
+        f"{a:.7f},{b:.6g}" for a, b in zip(t, ecu, strict=True))]) + "\n")
+    trial = emg.run_emg(model, emg_path, motion_path, horizon="trial")
+    frame = emg.run_emg(model, emg_path, motion_path)
+    assert trial.counted == frame.counted == ["ECU"]
+    assert trial.model["ECU"].shape == frame.model["ECU"].shape
+    assert not np.allclose(trial.model["ECU"], frame.model["ECU"])
+    from hand_elbow.cli import parser
+
+    assert parser().parse_args(["validate", "emg", "--horizon", "trial"]).horizon == "trial"

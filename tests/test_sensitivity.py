@@ -269,6 +269,21 @@ def test_outputs_written_and_summary_pure(study_run):
     assert "| wrist |" in text and "Failed tasks" in text
 
 
+def test_the_study_can_recruit_each_trial_as_a_whole(study_run, tmp_path):
+    study, run = study_run
+    trial = sensitivity.build_study(samples=1, trials=[TRIAL], seed=7, horizon="trial")
+    assert trial.spec["horizon"] == "trial" and study.spec["horizon"] == "frame"
+    done = run_study(trial, tmp_path / "t", workers=1, progress=False)
+    assert not done.failed
+    summary = sensitivity.summarize(trial.spec, done.results(), done.failed)
+    assert summary["horizon"] == "trial"
+    # the same standard model and trial, recruited over the whole trial: other loads
+    key = f"standard/{TRIAL}"
+    assert done.results()[key]["reaction_wrist"] != run.results()[key]["reaction_wrist"]
+    with pytest.raises(ValueError, match="horizon"):
+        sensitivity.build_study(samples=1, trials=[TRIAL], horizon="week")
+
+
 def test_cli_bad_trial_exits_2(tmp_path, capsys):
     status = main(["study", "sensitivity", "--samples", "2", "--trials", "nope",
                    "--out", str(tmp_path / "x")])

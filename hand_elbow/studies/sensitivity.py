@@ -20,6 +20,9 @@ Design (after the sensitivity study of Melzner 2022, doctoral thesis):
   0.16-0.4 s per 400-frame replay on a 2-core Xeon, since each frame's QP is solved 12 times
   (median) in the sequential iteration; 1,000 samples then take about an hour on 2 cores, not
   15 minutes; ``hand-elbow bench sensitivity --criterion polynomial`` measures it).
+  ``--horizon trial`` recruits each trial as one QP with first-order activation dynamics
+  (``he.Recruitment(horizon="trial")``), so the on-/off-sets follow activations that cannot
+  jump between frames.
 - Tasks: one per sample and trial (``s0042/thumb_flexion``), plus the unperturbed standard
   model of each trial (``standard/<trial>``). A sample is applied to one compiled model per
   worker process by editing its site positions and strengths
@@ -100,10 +103,15 @@ def _config(spec: Mapping[str, Any]) -> ModelConfig:
     return ModelConfig(**spec["model"]["config"])
 
 
-def _recruitment(criterion: str) -> he.Recruitment:
+_HORIZON_TEXT = {"frame": "frame by frame",
+                 "trial": "over each whole trial with first-order activation dynamics"}
+
+
+def _recruitment(criterion: str, horizon: str = "frame") -> he.Recruitment:
     if criterion == "polynomial":
-        return he.Recruitment(criterion="polynomial", power=comparison.RECRUITMENT_POWER)
-    return he.Recruitment()
+        return he.Recruitment(criterion="polynomial", power=comparison.RECRUITMENT_POWER,
+                              horizon=horizon)
+    return he.Recruitment(horizon=horizon)
 
 
 def _check_trials(trials: list[str] | None) -> list[str]:
@@ -117,13 +125,15 @@ def _check_trials(trials: list[str] | None) -> list[str]:
 
 def build_study(samples: int = DEFAULT_SAMPLES, trials: list[str] | None = None,
                 seed: int = DEFAULT_SEED, criterion: str = "quadratic",
-                config: ModelConfig | None = None) -> Study:
-    """The study: its spec (parameters, seed, trials, criterion, model configuration, frame
-    rate, package version), the sample matrix as ``arrays["samples"]`` and the tasks (the
-    standard model and every sample, for each trial)."""
+                config: ModelConfig | None = None, horizon: str = "frame") -> Study:
+    """The study: its spec (parameters, seed, trials, criterion, recruitment horizon
+    (``he.Recruitment.horizon``), model configuration, frame rate, package version), the
+    sample matrix as ``arrays["samples"]`` and the tasks (the standard model and every sample,
+    for each trial)."""
     trials = _check_trials(trials)
     if criterion not in CRITERIA:
         raise ValueError(f"criterion={criterion!r}; allowed: {', '.join(CRITERIA)}")
+    _recruitment(criterion, horizon)  # a bad horizon is refused before any work
     config = config or ModelConfig()
     model = he.build(config=config)
     params = perturbation.parameters(model)
@@ -136,6 +146,7 @@ def build_study(samples: int = DEFAULT_SAMPLES, trials: list[str] | None = None,
     spec = {
         "study": NAME, "samples": samples, "seed": seed, "trials": trials,
         "trial_tasks": {t: TRIALS[t] for t in trials}, "criterion": criterion,
+        "horizon": horizon,
         "recruitment_power": comparison.RECRUITMENT_POWER if criterion == "polynomial" else 2.0,
         "rate_hz": comparison.MODEL_RATE_HZ, "reaction_joints": list(REACTION_JOINTS),
         "model": {"config": config_dict, "subject": "reference"},
@@ -162,7 +173,7 @@ class _Worker:
         self.model = he.build(config=_config(spec))
         self.params = [perturbation.Parameter.from_dict(p) for p in spec["parameters"]]
         self.perturbation = perturbation.Perturbation(self.model, self.params)
-        self.recruitment = _recruitment(spec["criterion"])
+        self.recruitment = _recruitment(spec["criterion"], spec.get("horizon", "frame"))
         self._motions: dict[str, he.Motion] = {}
         self._standard: dict[str, dict[str, Any]] = {}
 
@@ -309,7 +320,9 @@ def summarize(spec: Mapping[str, Any], results: Mapping[str, Mapping[str, Any]],
     model, ``EPS_RELATIVE``) and of the on-/off-set differences per channel (pooled over the
     standard model's periods and the samples, ``EPS_TIME_S``); the failures. NaN is null."""
     out: dict[str, Any] = {"study": NAME, "samples": spec["samples"], "seed": spec["seed"],
-                           "criterion": spec["criterion"], "parameters": len(spec["parameters"]),
+                           "criterion": spec["criterion"],
+                           "horizon": spec.get("horizon", "frame"),
+                           "parameters": len(spec["parameters"]),
                            "eps_relative": list(EPS_RELATIVE), "eps_time_s": list(EPS_TIME_S),
                            "trials": {}}
     for trial in spec["trials"]:
@@ -428,7 +441,8 @@ def report_sections(spec: Mapping[str, Any], summary: Mapping[str, Any],
         f"{len(spec['excluded_sites'])} origin/insertion sites are not perturbed (pulley or wrap "
         "ends, the lumbrical origins on the FDP, the extensor-mechanism insertions: spec.json "
         f"`excluded_sites`). Trials: {', '.join(spec['trials'])}, replayed at "
-        f"{spec['rate_hz']:g} frames/s with the {spec['criterion']} criterion. Failed tasks: "
+        f"{spec['rate_hz']:g} frames/s with the {spec['criterion']} criterion, recruited "
+        f"{_HORIZON_TEXT[spec.get('horizon', 'frame')]}. Failed tasks: "
         f"{summary['failed']['count']}."), [])]
     for trial in spec["trials"]:
         s = summary["trials"][trial]
@@ -476,10 +490,10 @@ def write_outputs(run: StudyRun, spec: Mapping[str, Any] | None = None) -> dict[
 
 def run(samples: int = DEFAULT_SAMPLES, trials: list[str] | None = None,
         seed: int = DEFAULT_SEED, criterion: str = "quadratic", *, out: str | Path,
-        **engine: Any) -> tuple[StudyRun, dict[str, Any]]:
+        horizon: str = "frame", **engine: Any) -> tuple[StudyRun, dict[str, Any]]:
     """Build, run (or resume) the study into ``out`` (``engine``: ``run_study``'s options) and
     write its summary, figures and report."""
-    study = build_study(samples, trials, seed, criterion)
+    study = build_study(samples, trials, seed, criterion, horizon=horizon)
     result = run_study(study, out, **engine)
     return result, write_outputs(result, study.spec)
 
@@ -497,6 +511,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--criterion", choices=CRITERIA, default="quadratic",
                         help="recruitment: quadratic (default) or polynomial power 5 as the "
                              "EMG validation (over ten times slower)")
+    parser.add_argument("--horizon", choices=("frame", "trial"), default="frame",
+                        help="recruitment frame by frame (default) or each trial as one QP "
+                             "with activation dynamics (several times slower)")
 
 
 def run_from_args(args: argparse.Namespace) -> int:
@@ -506,7 +523,7 @@ def run_from_args(args: argparse.Namespace) -> int:
 
     trials = [t.strip() for t in args.trials.split(",") if t.strip()]
     result, summary = run(args.samples, trials, args.seed, args.criterion,
-                          **engine_options(args))
+                          horizon=args.horizon, **engine_options(args))
     for trial, s in summary["trials"].items():
         wrist = s["outputs"].get("reaction_wrist", {})
         print(f"  {trial}: {s['samples_done']} samples, wrist reaction "

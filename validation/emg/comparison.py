@@ -277,7 +277,8 @@ def run_emg(model: he.Model, emg_path: str | Path, motion_path: str | Path,
             recruitment_power: float = RECRUITMENT_POWER, *,
             model_rate_hz: float | None = MODEL_RATE_HZ, baseline_s: float = BASELINE_S,
             window_s: float = WINDOW_S,
-            activity_threshold: float = ACTIVITY_THRESHOLD) -> EMGComparison:
+            activity_threshold: float = ACTIVITY_THRESHOLD,
+            horizon: str = "frame") -> EMGComparison:
     """The whole comparison for one recording: read the EMG (``read_emg``) and the motion
     (``he.Motion.from_file``; joint angles, or markers through inverse kinematics), replay it
     with polynomial recruitment of ``recruitment_power`` (simple muscles), build the model
@@ -287,13 +288,18 @@ def run_emg(model: he.Model, emg_path: str | Path, motion_path: str | Path,
     model_rate_hz: the motion is resampled (linear interpolation of the angles, and of the
     effective gravity and marker RMS when present) to this many frames per second before the
     replay, 40 as in the original study; None replays at the motion's own rate. The EMG and
-    motion times must be on one clock (time 0 the same instant)."""
+    motion times must be on one clock (time 0 the same instant).
+
+    horizon: ``"frame"`` (static optimization, as the original study) or ``"trial"`` (the
+    whole recording as one QP with first-order activation dynamics, the default time
+    constants: ``he.Recruitment``), which limits how fast the model's activations can rise and
+    fall, and so moves its on- and off-sets."""
     recording = read_emg(emg_path)
     motion = he.Motion.from_file(motion_path, model=model)
     if model_rate_hz is not None:
         motion = _motion_at_rate(motion, model_rate_hz, motion_path)
-    results = he.replay(model, motion, recruitment=he.Recruitment(criterion="polynomial",
-                                                                  power=recruitment_power))
+    results = he.replay(model, motion, recruitment=he.Recruitment(
+        criterion="polynomial", power=recruitment_power, horizon=horizon))
     envelopes = model_envelopes(results.time, results.activation, results.muscles,
                                 model.muscle_groups)
     emg = process_channels(recording.channels, recording.rate_hz, recording.mvc, baseline_s,
