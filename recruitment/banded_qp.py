@@ -7,8 +7,8 @@ positive diagonal D: the shape of a trial's recruitment problem, where each fram
 to the next (``hand_elbow.recruitment.trial``). Each Newton system is one banded Cholesky
 factorisation (LAPACK ``dpbtrf``: about n kd^2 operations, linear in the trial's length) and two
 banded solves, so the cost grows linearly with the number of frames, where a general sparse
-factorisation of the same problem fills in (Clarabel's QDLDL: 7 s for 200 frames against about
-0.3 s here).
+factorisation of the same problem fills in (Clarabel with QDLDL takes about 7 s for 200
+frames; the README's trial-recruitment block times this solver).
 
 The method is Mehrotra's predictor-corrector (Mehrotra 1992; Nocedal & Wright 2006, sec. 16.6)
 with one step length for primal and dual variables, started from the framewise optimum pushed

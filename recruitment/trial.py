@@ -44,7 +44,7 @@ and start from the previous QP's answer. As frame-wise, the reserves (and the fr
 torques) are then recomputed from the clipped activations so that every frame's equilibrium
 holds exactly.
 
-Cost (``hand-elbow bench``'s trial block, ``benchmarks/trial_recruitment.py``). The trial
+Cost (the README's trial-recruitment block, from ``benchmarks/trial_recruitment.py``). The trial
 problem has about 120 variables and 400 rows per frame on WRAP-SINGLE. The banded solver takes
 about 20 Newton steps whatever the trial's length, each dominated by the factorisation (about
 0.1 s per 1,000 frames on one core), so it stays several times slower than frame-wise DAQP.
